@@ -211,13 +211,17 @@ _Z_START, _Z_BLEND, _Z_LAPSE, _Z_T, _Z_LNP = _smooth_zones()
 
 def _tm_lnp_exact(h_geo):
     """Exact US76 molecular-scale temperature (K) and ln p (ln Pa) at ``h_geo`` (m')."""
-    i = jnp.clip(
-        jnp.searchsorted(jnp.asarray(_H_BASE), h_geo, side="right", method="compare_all") - 1, 0, 6
+    # the layer's base values, picked by a cascade of comparisons (elementwise selects, which
+    # fuse with the arithmetic below, rather than a table lookup)
+    hb, tb, lb, lnpb = (
+        jnp.asarray(v[0], dtype=jnp.float64) for v in (_H_BASE, _T_BASE, _LAPSE, _LNP_BASE)
     )
-    hb = jnp.asarray(_H_BASE)[i]
-    tb = jnp.asarray(_T_BASE)[i]
-    lb = jnp.asarray(_LAPSE)[i]
-    lnpb = jnp.asarray(_LNP_BASE)[i]
+    for k in range(1, len(_H_BASE)):
+        above = h_geo >= _H_BASE[k]
+        hb = jnp.where(above, _H_BASE[k], hb)
+        tb = jnp.where(above, _T_BASE[k], tb)
+        lb = jnp.where(above, _LAPSE[k], lb)
+        lnpb = jnp.where(above, _LNP_BASE[k], lnpb)
     dh = h_geo - hb
     tm = tb + lb * dh
     iso = lb == 0.0

@@ -53,6 +53,9 @@ time and state). For reverse-mode gradients through a flight use
 
 from __future__ import annotations
 
+import functools
+from typing import NamedTuple
+
 import equinox as eqx
 import jax
 import jax.numpy as jnp
@@ -101,9 +104,19 @@ _E = (
     -1 / 40,
 )
 _SAFETY, _MIN_FACTOR, _MAX_FACTOR = 0.9, 0.2, 10.0
-_ERROR_EXPONENT = -1.0 / 5.0  # -1 / (order of the error estimator + 1)
+# PI control (Hairer's DOPRI5 with "Lund stabilisation"; Gustafsson 1991): the accepted-step
+# factor is 0.9 err^-(1/5 - 0.75 beta) err_prev^beta with beta = 0.04 (Hairer, Norsett &
+# Wanner, sec. II.4; on the 6-DOF benchmark flight beta 0.04-0.06 gave the fewest attempted
+# steps, 0.08 and above more); err_prev is floored at 1e-4
+_PI_BETA_DOPRI5 = 0.04
+_PI_MIN_PREVIOUS_ERROR = 1e-4
+STEP_CONTROLLERS = ("pi", "i")
+METHODS = ("dopri5", "dop853")
 _MAX_EVENT_ITERATIONS = 8
 _AUTO_CHUNK_LANES = 256
+# up to this many lanes the right-hand side's output is stacked in fused groups (_make_rhs);
+# measured on a 2-core x86 CPU: 15 % faster for one lane, slower from four lanes on
+_FUSED_STACK_MAX_LANES = 2
 
 
 class BatchSolution(eqx.Module):
@@ -138,41 +151,109 @@ def _rms(v: Array) -> Array:
 
 
 def _make_rhs(model: AbstractDynamics, aircraft, control, aircraft_axis, control_axis):
-    """f(t (B,), y (n, B)) -> (n, B): the model's vector field vmapped over the lanes."""
+    """f(t (B,), y (n, B)) -> (n, B): the model's vector field vmapped over the lanes.
 
-    def one(t, x, ac, ctl):
-        return model.state_derivative(x, ctl(t, x), ac)
+    Over many lanes the components are stacked as rows after the vmap, so that XLA computes
+    each as one contiguous, vectorised row. Over a few lanes (a single flight) kernel launches
+    dominate instead: the components are stacked inside the vmapped function in groups of at
+    most four, which XLA's CPU backend fuses with the code computing them.
+    """
+    in_axes = (0, 1, aircraft_axis, control_axis)
 
-    batched = jax.vmap(one, in_axes=(0, 1, aircraft_axis, control_axis), out_axes=0)
+    def components(t, x, ac, ctl):
+        return model.state_derivative_components(x, ctl(t, x), ac)
+
+    def grouped(t, x, ac, ctl):
+        rows = components(t, x, ac, ctl)
+        return jnp.concatenate([jnp.stack(rows[i : i + 4]) for i in range(0, len(rows), 4)])
+
+    by_rows = jax.vmap(components, in_axes=in_axes, out_axes=0)
+    by_groups = jax.vmap(grouped, in_axes=in_axes, out_axes=1)
 
     def rhs(t, y):
-        out = batched(t, y, aircraft, control)  # (B, n)
-        # component by component: slices of the model's stacked output, stacked along the state
-        # axis, so XLA computes each component as a contiguous row instead of interleaving the
-        # components and transposing
-        return jnp.stack([out[:, j] for j in range(out.shape[1])], axis=0)
+        if y.shape[1] > _FUSED_STACK_MAX_LANES:
+            return jnp.stack(by_rows(t, y, aircraft, control))
+        return by_groups(t, y, aircraft, control)
 
     return rhs
 
 
-def _rk_step(f, t, y, k1, h, t_last):
-    """One Dormand-Prince step of size h (B,) from (t, y); stages at c = 1 are evaluated at
-    ``t_last`` (t + h, or the instant before a control jump). Returns (y_new, f(y_new), error)."""
+class _Tableau(NamedTuple):
+    """An embedded explicit Runge-Kutta pair: nodes c, coefficients a (rows of the lower
+    triangle), solution weights b, the order of the solution and of the error estimator, and
+    the error weights (``e`` for one estimate; ``e5`` and ``e3`` for DOP853's two)."""
+
+    c: tuple[float, ...]
+    a: tuple[tuple[float, ...], ...]
+    b: tuple[float, ...]
+    order: int
+    error_order: int
+    e: tuple[float, ...] = ()
+    e5: tuple[float, ...] = ()
+    e3: tuple[float, ...] = ()
+    pi_beta: float = 0.0
+
+
+_DOPRI5 = _Tableau(c=_C[:6], a=_A, b=_B[:6], order=5, error_order=4, e=_E, pi_beta=_PI_BETA_DOPRI5)
+
+
+@functools.cache
+def _dop853() -> _Tableau:
+    """Dormand and Prince's 8(5,3) pair as in Hairer's DOP853 (Hairer, Norsett & Wanner 1993,
+    sec. II.10), with the coefficients SciPy publishes on its ``DOP853`` class (no PI term, as in
+    Hairer's code)."""
+    from scipy.integrate import DOP853
+
+    n = DOP853.n_stages  # 12
+    a = tuple(tuple(float(v) for v in DOP853.A[i, :i]) for i in range(n))
+    return _Tableau(
+        c=tuple(float(v) for v in DOP853.C[:n]),
+        a=a,
+        b=tuple(float(v) for v in DOP853.B),
+        order=8,
+        error_order=7,
+        e5=tuple(float(v) for v in DOP853.E5[:n]),
+        e3=tuple(float(v) for v in DOP853.E3[:n]),
+    )
+
+
+def _tableau(method: str) -> _Tableau:
+    return _DOPRI5 if method == "dopri5" else _dop853()
+
+
+def _weighted(ws, ks):
+    """sum_i w_i k_i over the nonzero weights."""
+    return sum(w * k for w, k in zip(ws, ks, strict=False) if w != 0.0)
+
+
+def _rk_step(tab: _Tableau, f, t, y, k1, h, t_last, atol, rtol):
+    """One step of the pair ``tab`` of size h (B,) from (t, y); stages at c = 1 are evaluated at
+    ``t_last`` (t + h, or the instant before a control jump). Returns (y_new, f(y_new), error
+    norm (B,)): the root-mean-square error relative to atol + rtol max(|y|, |y_new|), or for
+    DOP853 Hairer's blend of its fifth- and third-order estimates."""
     hb = h[None, :]
     ks = [k1]
-    for i in range(1, 6):
-        dy = sum(a * k for a, k in zip(_A[i], ks, strict=True) if a != 0.0)
-        ti = t_last if _C[i] == 1.0 else t + _C[i] * h
-        ks.append(f(ti, y + hb * dy))
-    y_new = y + hb * sum(b * k for b, k in zip(_B, ks, strict=False) if b != 0.0)
-    k7 = f(t_last, y_new)
-    ks.append(k7)
-    err = hb * sum(e * k for e, k in zip(_E, ks, strict=True) if e != 0.0)
-    return y_new, k7, err
+    for i in range(1, len(tab.c)):
+        ti = t_last if tab.c[i] == 1.0 else t + tab.c[i] * h
+        ks.append(f(ti, y + hb * _weighted(tab.a[i], ks)))
+    y_new = y + hb * _weighted(tab.b, ks)
+    k_new = f(t_last, y_new)
+    scale = atol + rtol * jnp.maximum(jnp.abs(y), jnp.abs(y_new))
+    if tab.e:
+        norm = _rms(hb * _weighted(tab.e, ks + [k_new]) / scale)
+    else:
+        # Hairer's DOP853 norm: |h| e5^2 / sqrt(n (e5^2 + 0.01 e3^2)) (sums of squares)
+        e5 = jnp.sum((_weighted(tab.e5, ks) / scale) ** 2, axis=0)
+        e3 = jnp.sum((_weighted(tab.e3, ks) / scale) ** 2, axis=0)
+        denominator = e5 + 0.01 * e3
+        safe = jnp.where(denominator > 0.0, denominator, 1.0)
+        norm = jnp.where(denominator > 0.0, jnp.abs(h) * e5 / jnp.sqrt(safe * y.shape[0]), 0.0)
+    return y_new, k_new, norm
 
 
-def _initial_step(f, t0, y0, f0, t1, rtol, atol):
-    """Hairer, Norsett & Wanner (1993) sec. II.4 starting step, per lane (B,)."""
+def _initial_step(f, t0, y0, f0, t1, rtol, atol, error_order):
+    """Hairer, Norsett & Wanner (1993) sec. II.4 starting step, per lane (B,), for a pair whose
+    error estimator has order ``error_order`` (as SciPy's ``select_initial_step``)."""
     interval = t1 - t0
     scale = atol + jnp.abs(y0) * rtol
     d0 = _rms(y0 / scale)
@@ -185,7 +266,7 @@ def _initial_step(f, t0, y0, f0, t1, rtol, atol):
     h1 = jnp.where(
         dmax <= 1e-15,
         jnp.maximum(1e-6, h0 * 1e-3),
-        (0.01 / jnp.where(dmax > 0, dmax, 1.0)) ** (1.0 / 5.0),
+        (0.01 / jnp.where(dmax > 0, dmax, 1.0)) ** (1.0 / (error_order + 1)),
     )
     return jnp.minimum(jnp.minimum(100.0 * h0, h1), interval)
 
@@ -211,19 +292,22 @@ def _integrate_lanes(
     dt0,
     max_steps,
     *,
+    method,
     step_size,
+    controller,
     ground_stop,
     aircraft_axis,
     control_axis,
 ):
     """The lockstep loop over one group of lanes, x0 of shape (B, n)."""
+    tab = _tableau(method)
     f = _make_rhs(model, aircraft, control, aircraft_axis, control_axis)
     y0 = x0.T  # (n, B): each state component contiguous over the lanes
     n_lanes = y0.shape[1]
     t_init = jnp.full((n_lanes,), t0, dtype=y0.dtype)
     k1 = f(t_init, y0)
     if dt0 is None:
-        h_init = _initial_step(f, t_init, y0, k1, t1, rtol, atol)
+        h_init = _initial_step(f, t_init, y0, k1, t1, rtol, atol, tab.error_order)
     else:
         h_init = jnp.broadcast_to(jnp.asarray(dt0, dtype=y0.dtype), (n_lanes,))
     h_init = jax.lax.stop_gradient(h_init)
@@ -246,7 +330,7 @@ def _integrate_lanes(
     state = (
         y0,
         k1,
-        jnp.stack([t_init, h_init]),
+        jnp.stack([t_init, h_init, jnp.full_like(t_init, _PI_MIN_PREVIOUS_ERROR)]),
         jnp.zeros((7, n_lanes), dtype=jnp.int32),
         jnp.zeros((), dtype=jnp.int32),
     )
@@ -256,7 +340,7 @@ def _integrate_lanes(
 
     def body(s):
         y, k1, th, flags, it = s
-        t, h_prev = th[0], th[1]
+        t, h_prev, err_prev = th[0], th[1], th[2]
         phase, status = flags[_PHASE], flags[_STATUS]
         was_rejected, fresh = flags[_REJECTED] != 0, flags[_FRESH] != 0
         if jump_ts is not None:
@@ -285,22 +369,28 @@ def _integrate_lanes(
             t_before = jnp.nextafter(jax.lax.stop_gradient(t_jump), -jnp.inf)
             t_last = jnp.where(jumped, t_before, t_end)
         h = jnp.where(stepping, t_end - t, h)
-        y_new, k_new, err = _rk_step(f, t, y, k1, h, t_last)
-
-        scale = atol + rtol * jnp.maximum(jnp.abs(y), jnp.abs(y_new))
+        y_new, k_new, norm = _rk_step(tab, f, t, y, k1, h, t_last, atol, rtol)
         # step-size decisions carry no derivative: forward-mode derivatives are those of the
         # Runge-Kutta map along the chosen steps
-        norm = jax.lax.stop_gradient(_rms(err / scale))
+        norm = jax.lax.stop_gradient(norm)
         if shared:
             finite = jnp.where(jnp.isfinite(norm), norm, jnp.inf)
             norm = jnp.broadcast_to(jnp.max(jnp.where(stepping, finite, 0.0)), norm.shape)
         ok = norm < 1.0  # False for a NaN norm
-        # one power for both step-size factors: 0.9 norm^(-1/5), clipped to [0.2, 10]
         positive = jnp.where(jnp.isfinite(norm) & (norm > 0.0), norm, jnp.where(ok, 1.0, 1e30))
-        factor = _SAFETY * positive**_ERROR_EXPONENT
-        grow = jnp.where(norm == 0.0, _MAX_FACTOR, jnp.minimum(_MAX_FACTOR, factor))
+        log_norm = jnp.log(positive)
+        # 0.9 norm^-alpha (err_prev^beta after an accepted step), clipped to [0.2, 10], with
+        # alpha = 1/(q+1) - 0.75 beta, q the error estimator's order; beta = 0 is SciPy's rule
+        beta = tab.pi_beta if controller == "pi" else 0.0
+        alpha = 1.0 / (tab.error_order + 1) - 0.75 * beta
+        shrink_factor = _SAFETY * jnp.exp(-alpha * log_norm)
+        grow_factor = shrink_factor
+        if beta:
+            grow_factor = shrink_factor * jnp.exp(beta * jnp.log(err_prev))
+        grow = jnp.where(norm == 0.0, _MAX_FACTOR, jnp.minimum(_MAX_FACTOR, grow_factor))
+        grow = jnp.maximum(_MIN_FACTOR, grow)
         grow = jnp.where(was_rejected, jnp.minimum(1.0, grow), grow)
-        shrink = jnp.maximum(_MIN_FACTOR, factor)
+        shrink = jnp.maximum(_MIN_FACTOR, shrink_factor)
 
         accept = stepping & ok
         reject = stepping & ~ok
@@ -351,7 +441,13 @@ def _integrate_lanes(
         return (
             jnp.where(take[None, :], y_new, y),
             jnp.where(take[None, :], k_new, k1),
-            jnp.stack([t_next, h_next]),
+            jnp.stack(
+                [
+                    t_next,
+                    h_next,
+                    jnp.where(accept, jnp.maximum(norm, _PI_MIN_PREVIOUS_ERROR), err_prev),
+                ]
+            ),
             flags,
             it + 1,
         )
@@ -524,7 +620,9 @@ def integrate_batch(
     t0: float = 0.0,
     rtol: float = 1e-6,
     atol: float = 1e-9,
+    method: str = "dopri5",
     step_size: str = "per_lane",
+    step_controller: str = "pi",
     ground_stop: bool = False,
     ground_altitude: float = 0.0,
     event_atol: float = 1e-10,
@@ -547,8 +645,14 @@ def integrate_batch(
         t1: final time, s (> t0).
         t0: initial time, s.
         rtol, atol: relative and absolute error tolerances (per state component).
+        method: ``"dopri5"`` (Dormand-Prince 5(4), SciPy's RK45; default) or ``"dop853"``
+            (Dormand-Prince 8(5,3), SciPy's DOP853: 12 evaluations a step, fewer steps at
+            tight tolerances); see the module docstring.
         step_size: ``"per_lane"`` (each lane its own step size) or ``"shared"`` (one step size
             for the whole batch, from the largest error norm); see the module docstring.
+        step_controller: ``"pi"`` (default; proportional-integral step-size control, fewer
+            rejected steps) or ``"i"`` (SciPy's RK45 rule, step for step the same steps); see
+            the module docstring.
         ground_stop: stop each lane at ground contact (altitude falling through
             ``ground_altitude``, m); needs ``step_size="per_lane"``. Without it every lane is
             integrated to ``t1`` whatever its altitude.
@@ -576,6 +680,12 @@ def integrate_batch(
     """
     if step_size not in STEP_SIZE_MODES:
         raise ValueError(f"step_size must be one of {STEP_SIZE_MODES}, got {step_size!r}")
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    if step_controller not in STEP_CONTROLLERS:
+        raise ValueError(
+            f"step_controller must be one of {STEP_CONTROLLERS}, got {step_controller!r}"
+        )
     if ground_stop and step_size != "per_lane":
         raise ValueError('ground_stop needs step_size="per_lane"')
     if not t1 > t0:
@@ -609,7 +719,9 @@ def integrate_batch(
         as_f(event_atol),
         None if dt0 is None else as_f(dt0),
         np.asarray(max_steps, dtype=np.int32),
+        method=method,
         step_size=step_size,
+        controller=step_controller,
         ground_stop=ground_stop,
         aircraft_axis=aircraft_axis,
         control_axis=control_axis,

@@ -65,7 +65,10 @@ class JetThrust(AbstractPropulsion):
 
     def max_thrust(self, h, rho, mach) -> Array:
         lapse = 1.0 - jnp.exp((h - self.h_lapse) / self.h_scale)
-        return self.T_SL * (rho / self.rho_SL) ** self.density_exponent * lapse
+        # (rho / rho_SL)^n as exp(n ln(rho / rho_SL)): the same number, and two vectorised
+        # operations on XLA's CPU backend where a float64 power is a scalar library call
+        density_lapse = jnp.exp(self.density_exponent * jnp.log(rho / self.rho_SL))
+        return self.T_SL * density_lapse * lapse
 
     def fuel_flow(self, thrust) -> Array:
         return self.tsfc * thrust

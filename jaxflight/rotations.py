@@ -16,6 +16,7 @@ from __future__ import annotations
 import jax.numpy as jnp
 
 from jaxflight._types import Array, Matrix3, Quaternion, Vector3
+from jaxflight.trig import sin_cos
 
 
 def safe_norm(v: Array, axis: int = -1, eps: float = 1e-30) -> Array:
@@ -23,18 +24,26 @@ def safe_norm(v: Array, axis: int = -1, eps: float = 1e-30) -> Array:
     return jnp.sqrt(jnp.sum(v * v, axis=axis) + eps)
 
 
+def dcm_entries_from_euler(phi, theta, psi) -> tuple[tuple[Array, Array, Array], ...]:
+    """Entries of the earth(NED)-to-body DCM ``C_bn`` from 3-2-1 Euler angles (rad), as three
+    rows of three arrays (the broadcast shape of the angles).
+
+    Kept as separate arrays rather than one (3, 3) array so that code batched over many flights
+    holds each entry as one contiguous array of lanes (see :mod:`jaxflight.dynamics.six_dof`).
+    """
+    sphi, cphi = sin_cos(phi)
+    sth, cth = sin_cos(theta)
+    spsi, cpsi = sin_cos(psi)
+    return (
+        (cth * cpsi, cth * spsi, -sth),
+        (sphi * sth * cpsi - cphi * spsi, sphi * sth * spsi + cphi * cpsi, sphi * cth),
+        (cphi * sth * cpsi + sphi * spsi, cphi * sth * spsi - sphi * cpsi, cphi * cth),
+    )
+
+
 def dcm_from_euler(phi, theta, psi) -> Matrix3:
     """Earth(NED)-to-body DCM ``C_bn`` from 3-2-1 Euler angles (rad)."""
-    sphi, cphi = jnp.sin(phi), jnp.cos(phi)
-    sth, cth = jnp.sin(theta), jnp.cos(theta)
-    spsi, cpsi = jnp.sin(psi), jnp.cos(psi)
-    return jnp.array(
-        [
-            [cth * cpsi, cth * spsi, -sth],
-            [sphi * sth * cpsi - cphi * spsi, sphi * sth * spsi + cphi * cpsi, sphi * cth],
-            [cphi * sth * cpsi + sphi * spsi, cphi * sth * spsi - sphi * cpsi, cphi * cth],
-        ]
-    )
+    return jnp.array(dcm_entries_from_euler(phi, theta, psi))
 
 
 def euler_from_dcm(C_bn: Matrix3) -> Vector3:
@@ -47,9 +56,9 @@ def euler_from_dcm(C_bn: Matrix3) -> Vector3:
 
 def quaternion_from_euler(phi, theta, psi) -> Quaternion:
     """Unit quaternion (scalar first) of the earth-to-body rotation from 3-2-1 Euler angles (rad)."""
-    cr, sr = jnp.cos(phi / 2), jnp.sin(phi / 2)
-    cp, sp = jnp.cos(theta / 2), jnp.sin(theta / 2)
-    cy, sy = jnp.cos(psi / 2), jnp.sin(psi / 2)
+    sr, cr = sin_cos(0.5 * phi)
+    sp, cp = sin_cos(0.5 * theta)
+    sy, cy = sin_cos(0.5 * psi)
     return jnp.array(
         [
             cr * cp * cy + sr * sp * sy,
@@ -60,17 +69,21 @@ def quaternion_from_euler(phi, theta, psi) -> Quaternion:
     )
 
 
+def dcm_entries_from_quaternion(q0, q1, q2, q3) -> tuple[tuple[Array, Array, Array], ...]:
+    """Entries of the earth-to-body DCM from quaternion components (scalar first), normalized
+    first; three rows of three arrays, as :func:`dcm_entries_from_euler`."""
+    inv_norm = 1.0 / jnp.sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3 + 1e-30)
+    q0, q1, q2, q3 = q0 * inv_norm, q1 * inv_norm, q2 * inv_norm, q3 * inv_norm
+    return (
+        (q0**2 + q1**2 - q2**2 - q3**2, 2 * (q1 * q2 + q0 * q3), 2 * (q1 * q3 - q0 * q2)),
+        (2 * (q1 * q2 - q0 * q3), q0**2 - q1**2 + q2**2 - q3**2, 2 * (q2 * q3 + q0 * q1)),
+        (2 * (q1 * q3 + q0 * q2), 2 * (q2 * q3 - q0 * q1), q0**2 - q1**2 - q2**2 + q3**2),
+    )
+
+
 def dcm_from_quaternion(q: Quaternion) -> Matrix3:
     """Earth-to-body DCM from a quaternion (scalar first); ``q`` is normalized first."""
-    q = q / safe_norm(q)
-    q0, q1, q2, q3 = q[0], q[1], q[2], q[3]
-    return jnp.array(
-        [
-            [q0**2 + q1**2 - q2**2 - q3**2, 2 * (q1 * q2 + q0 * q3), 2 * (q1 * q3 - q0 * q2)],
-            [2 * (q1 * q2 - q0 * q3), q0**2 - q1**2 + q2**2 - q3**2, 2 * (q2 * q3 + q0 * q1)],
-            [2 * (q1 * q3 + q0 * q2), 2 * (q2 * q3 - q0 * q1), q0**2 - q1**2 - q2**2 + q3**2],
-        ]
-    )
+    return jnp.array(dcm_entries_from_quaternion(q[0], q[1], q[2], q[3]))
 
 
 def euler_from_quaternion(q: Quaternion) -> Vector3:
@@ -78,35 +91,39 @@ def euler_from_quaternion(q: Quaternion) -> Vector3:
     return euler_from_dcm(dcm_from_quaternion(q))
 
 
+def euler_rate_components(phi, theta, p, q, r) -> tuple[Array, Array, Array]:
+    """``(phi_dot, theta_dot, psi_dot)`` (rad/s) from roll and pitch angles (rad) and body rates
+    p, q, r (rad/s), as separate arrays. Singular at theta = +-90 deg."""
+    sphi, cphi = sin_cos(phi)
+    sth, cth = sin_cos(theta)
+    psi_dot = (q * sphi + r * cphi) / cth
+    return p + psi_dot * sth, q * cphi - r * sphi, psi_dot
+
+
 def euler_rates(phi, theta, omega_b: Vector3) -> Vector3:
     """Euler-angle rates ``[phi_dot, theta_dot, psi_dot]`` (rad/s) from body rates ``[p, q, r]``.
 
     Singular at theta = +-90 deg (use the quaternion variant there).
     """
-    p, q, r = omega_b[0], omega_b[1], omega_b[2]
-    sphi, cphi = jnp.sin(phi), jnp.cos(phi)
-    tth, cth = jnp.tan(theta), jnp.cos(theta)
-    return jnp.array(
-        [
-            p + (q * sphi + r * cphi) * tth,
-            q * cphi - r * sphi,
-            (q * sphi + r * cphi) / cth,
-        ]
+    return jnp.array(euler_rate_components(phi, theta, omega_b[0], omega_b[1], omega_b[2]))
+
+
+def quaternion_rate_components(q0, q1, q2, q3, p, q, r) -> tuple[Array, Array, Array, Array]:
+    """Quaternion derivative components (1/s), ``0.5 * Omega(omega_b) q``, for body rates in
+    rad/s, as separate arrays."""
+    return (
+        0.5 * (-p * q1 - q * q2 - r * q3),
+        0.5 * (p * q0 + r * q2 - q * q3),
+        0.5 * (q * q0 - r * q1 + p * q3),
+        0.5 * (r * q0 + q * q1 - p * q2),
     )
 
 
 def quaternion_rate(q: Quaternion, omega_b: Vector3) -> Quaternion:
     """Quaternion derivative ``q_dot = 0.5 * Omega(omega_b) q`` (1/s) for body rates in rad/s."""
-    p, qq, r = omega_b[0], omega_b[1], omega_b[2]
-    omega = jnp.array(
-        [
-            [0.0, -p, -qq, -r],
-            [p, 0.0, r, -qq],
-            [qq, -r, 0.0, p],
-            [r, qq, -p, 0.0],
-        ]
+    return jnp.array(
+        quaternion_rate_components(q[0], q[1], q[2], q[3], omega_b[0], omega_b[1], omega_b[2])
     )
-    return 0.5 * omega @ q
 
 
 def dcm_body_to_wind(alpha, beta) -> Matrix3:

@@ -133,17 +133,41 @@ def test_equilibrium_glide_stays_put(paperplane, glide_point):
     np.testing.assert_allclose(x[:, 3], V * np.cos(gamma) * t1, rtol=1e-9)
 
 
-def test_per_lane_matches_scipy_rk45_step_for_step(paperplane):
-    """The per-lane integrator uses RK45's method, error norm and step-size rule, so at equal
-    tolerances it reproduces solve_ivp's result to round-off, not merely to the tolerance."""
+@pytest.mark.parametrize(("method", "scipy_method"), [("dopri5", "RK45"), ("dop853", "DOP853")])
+def test_per_lane_matches_scipy_step_for_step(paperplane, method, scipy_method):
+    """With SciPy's step-size rule (step_controller="i") the per-lane integrator uses the same
+    pair, error norm and step-size rule as solve_ivp's RK45 or DOP853, so at equal tolerances
+    it reproduces solve_ivp's result to round-off, not merely to the tolerance, in the same
+    number of steps."""
     alpha = 0.17
     x0 = _lanes(np.linspace(2.0, 7.0, N_LANES), -0.18)
-    sol = integrate_batch(PM, paperplane, x0, Constant(jnp.array([alpha, 0.0])), 6.0)
+    sol = integrate_batch(
+        PM,
+        paperplane,
+        x0,
+        Constant(jnp.array([alpha, 0.0])),
+        6.0,
+        method=method,
+        step_controller="i",
+    )
     rhs = _numpy_point_mass(paperplane, alpha)
     for i in range(N_LANES):
-        ref = solve_ivp(rhs, (0.0, 6.0), x0[i], method="RK45", rtol=1e-6, atol=1e-9)
+        ref = solve_ivp(rhs, (0.0, 6.0), x0[i], method=scipy_method, rtol=1e-6, atol=1e-9)
         np.testing.assert_allclose(np.asarray(sol.x[i]), ref.y[:, -1], rtol=1e-10, atol=1e-10)
         assert int(sol.n_accepted[i]) == ref.t.size - 1
+
+
+@pytest.mark.parametrize("method", ["dopri5", "dop853"])
+def test_pi_control_within_tolerance_of_tight_reference(paperplane, method):
+    """The default PI step-size control (Hairer's DOPRI5 beta = 0.04; none for DOP853) keeps
+    the result within the tolerance of a tight DOP853 reference."""
+    alpha = 0.17
+    x0 = _lanes(np.linspace(2.0, 7.0, N_LANES), -0.18)
+    sol = integrate_batch(PM, paperplane, x0, Constant(jnp.array([alpha, 0.0])), 6.0, method=method)
+    rhs = _numpy_point_mass(paperplane, alpha)
+    for i in range(N_LANES):
+        ref = solve_ivp(rhs, (0.0, 6.0), x0[i], method="DOP853", rtol=1e-13, atol=1e-13)
+        np.testing.assert_allclose(np.asarray(sol.x[i]), ref.y[:, -1], rtol=2e-5, atol=2e-5)
 
 
 def test_shared_steps_within_tolerance_of_tight_reference(paperplane):
@@ -242,7 +266,8 @@ from jaxflight.dynamics import PointMassLongitudinal
 n = 7
 x0 = np.stack([np.linspace(2, 7, n), np.full(n, -0.18), np.full(n, 2.0), np.zeros(n)], 1)
 sol = integrate_batch(PointMassLongitudinal(), load_aircraft("paperplane"), x0,
-                      Constant(jnp.array([0.17, 0.0])), 6.0, devices="auto", chunk_size=3)
+                      Constant(jnp.array([0.17, 0.0])), 6.0, devices="auto", chunk_size=3,
+                      step_controller="i")
 print(json.dumps({"devices": jax.device_count(), "x": np.asarray(sol.x).tolist(),
                   "x0": x0.tolist(), "status": np.asarray(sol.status).tolist()}))
 """
@@ -289,6 +314,10 @@ def test_bad_requests(paperplane):
         integrate_batch(PM, paperplane, x0, c, 1.0, step_size="adaptive")
     with pytest.raises(ValueError, match="ground_stop"):
         integrate_batch(PM, paperplane, x0, c, 1.0, step_size="shared", ground_stop=True)
+    with pytest.raises(ValueError, match="method"):
+        integrate_batch(PM, paperplane, x0, c, 1.0, method="rk4")
+    with pytest.raises(ValueError, match="step_controller"):
+        integrate_batch(PM, paperplane, x0, c, 1.0, step_controller="pid")
     with pytest.raises(ValueError, match="must exceed"):
         integrate_batch(PM, paperplane, x0, c, 0.0)
     with pytest.raises(ValueError, match=r"\(B, 4\)"):

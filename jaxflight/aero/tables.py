@@ -15,23 +15,32 @@ import numpy as np
 from jaxflight._types import Array
 
 
-def segment_index(x, xp: Array) -> Array:
-    """Index k of the segment [xp[k], xp[k+1]] holding x; at a breakpoint, the segment above.
+def segment_ends(x, xp: Array, *columns: Array) -> list[tuple[Array, Array]]:
+    """``(c[k], c[k+1])`` for each column ``c`` (``xp`` first), with k the index of the segment
+    [xp[k], xp[k+1]] holding ``x``: at a breakpoint the segment above, below ``xp[0]`` the first
+    segment, beyond ``xp[-1]`` the last.
 
-    Counted by comparison with every breakpoint, which for short tables is faster than a binary
-    search (no loop in the compiled program)."""
+    Chosen by a cascade of comparisons, one per interior breakpoint: elementwise selects, which
+    XLA fuses with the interpolation arithmetic, instead of a reduction and table gathers (for
+    the short tables of aerodynamic data this is the cheaper program, the more so inside an
+    integrator's loop)."""
     xp = jnp.asarray(xp)
-    return jnp.clip(jnp.sum(xp <= x) - 1, 0, xp.shape[0] - 2)
+    cols = [xp] + [jnp.asarray(c) for c in columns]
+    ends = [(c[0], c[1]) for c in cols]
+    for k in range(1, xp.shape[0] - 1):
+        above = x >= xp[k]
+        ends = [
+            (jnp.where(above, c[k], lo), jnp.where(above, c[k + 1], hi))
+            for c, (lo, hi) in zip(cols, ends, strict=True)
+        ]
+    return ends
 
 
 def interp_linear(x, xp: Array, fp: Array) -> Array:
     """Piecewise-linear interpolation of ``fp(xp)`` at ``x`` (``xp`` increasing; callers check
     the range, beyond it the end segments extend). At a breakpoint the derivative is that of the
     segment above, as ``jnp.interp``'s."""
-    xp = jnp.asarray(xp)
-    k = segment_index(x, xp)
-    x0, x1 = xp[k], xp[k + 1]
-    f0, f1 = fp[k], fp[k + 1]
+    (x0, x1), (f0, f1) = segment_ends(x, xp, fp)
     return f0 + (x - x0) * (f1 - f0) / (x1 - x0)
 
 
@@ -63,13 +72,11 @@ def pchip_slopes(xp: np.ndarray, fp: np.ndarray) -> np.ndarray:
 
 def interp_pchip(x, xp: Array, fp: Array, slopes: Array) -> Array:
     """Cubic Hermite interpolation at ``x`` with node slopes from :func:`pchip_slopes`."""
-    xp = jnp.asarray(xp)
-    idx = segment_index(x, xp)
-    x0, x1 = xp[idx], xp[idx + 1]
+    (x0, x1), (f0, f1), (d0, d1) = segment_ends(x, xp, fp, slopes)
     h = x1 - x0
     t = (x - x0) / h
     h00 = 2 * t**3 - 3 * t**2 + 1
     h10 = t**3 - 2 * t**2 + t
     h01 = -2 * t**3 + 3 * t**2
     h11 = t**3 - t**2
-    return h00 * fp[idx] + h10 * h * slopes[idx] + h01 * fp[idx + 1] + h11 * h * slopes[idx + 1]
+    return h00 * f0 + h10 * h * d0 + h01 * f1 + h11 * h * d1

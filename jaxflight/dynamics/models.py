@@ -5,7 +5,7 @@ A model is a stateless :class:`equinox.Module` (so it is static under ``jit``) t
 * ``vector_field(t, x, args)``: the diffrax right-hand side, ``args = model.make_args(aircraft,
   control)``;
 * ``state_derivative(x, u, aircraft)``: x_dot at a state and control vector (for trim and
-  linearization);
+  linearization), and ``state_derivative_components`` the same as one array per component;
 * ``altitude(x)``: geometric altitude (m), for ground-contact events;
 * ``outputs(x, u, aircraft)``: named derived quantities (air data, flight-path angle, load factor).
 """
@@ -40,6 +40,13 @@ class AbstractDynamics(eqx.Module):
     @abc.abstractmethod
     def state_derivative(self, x: Array, u: Array, aircraft: Aircraft) -> Array:
         """x_dot at state x and controls u."""
+
+    def state_derivative_components(self, x: Array, u: Array, aircraft: Aircraft) -> list[Array]:
+        """x_dot as a list with one array per state component (the same values as
+        :meth:`state_derivative`), for batched integrators that lay the batch out component by
+        component."""
+        x_dot = self.state_derivative(x, u, aircraft)
+        return [x_dot[i] for i in range(x_dot.shape[0])]
 
     @abc.abstractmethod
     def altitude(self, x: Array) -> Array:
@@ -142,6 +149,9 @@ class SixDofEuler(_SixDofBase):
     def state_derivative(self, x, u, aircraft):
         return six_dof.euler_state_derivative(x, u, aircraft)
 
+    def state_derivative_components(self, x, u, aircraft):
+        return six_dof.euler_state_derivative_components(x, u, aircraft)
+
     def _attitude(self, x):
         return dcm_from_euler(x[9], x[10], x[11]), x[9:12]
 
@@ -155,6 +165,9 @@ class SixDofQuaternion(_SixDofBase):
 
     def state_derivative(self, x, u, aircraft):
         return six_dof.quaternion_state_derivative(x, u, aircraft)
+
+    def state_derivative_components(self, x, u, aircraft):
+        return six_dof.quaternion_state_derivative_components(x, u, aircraft)
 
     def _attitude(self, x):
         return dcm_from_quaternion(x[9:13]), euler_from_quaternion(x[9:13])
