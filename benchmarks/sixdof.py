@@ -5,24 +5,31 @@ The T-X (MAE 331 Assignment 6 model) is trimmed in level flight at Mach 0.75 and
 controls, and the flight is integrated for 60 s with the Euler-angle 6-DOF model
 (:class:`jaxflight.dynamics.SixDofEuler`) at rtol = 1e-6, atol = 1e-9, keeping the final state.
 
-* single flight: jaxflight's lockstep integrator with one lane
-  (:func:`jaxflight.batch.integrate_batch`, the headline) and diffrax's Dopri5 through
-  :func:`jaxflight.simulate.solve`, both told that the control jumps at 0.5 s, against SciPy
-  ``solve_ivp(method="RK45")`` over the NumPy port of the same right-hand side
-  (:class:`_common.TxNumpy`), integrated in two pieces, [0, 0.5] s and [0.5, 60] s, so it too
-  steps onto the jump;
+The baseline is SciPy ``solve_ivp(method="RK45")`` over the NumPy port of the same right-hand
+side (:class:`_common.TxNumpy`), integrated in two pieces, [0, 0.5] s and [0.5, 60] s, so that it
+steps onto the control jump as jaxflight is told to. jaxflight's lockstep integrator
+(:func:`jaxflight.batch.integrate_batch`) runs with two pairs at the same tolerances:
+``dopri5`` (Dormand-Prince 5(4), RK45's pair, with PI step control) and ``dop853``
+(Dormand-Prince 8(5,3), fewer steps); SciPy's ``DOP853`` is timed too, so that each pair is also
+compared like for like.
+
+* single flight: each jaxflight pair with one lane, and diffrax's Dopri5 through
+  :func:`jaxflight.simulate.solve`; the headline ``single_speedup`` is the fastest jaxflight
+  variant against SciPy RK45;
 * batch: 1,000 starts perturbed from the trim (seeded normal perturbations of every state), by
   ``integrate_batch`` with per-lane step sizes (lanes split over the CPU cores: the script sets
   ``XLA_FLAGS=--xla_force_host_platform_device_count=<cores>`` before JAX starts; ``--devices 1``
   turns that off), the same on one device, one shared step size, and ``jax.vmap`` over diffrax;
-  the headline is the fastest of them; SciPy's throughput is that of its loop over a subset
-  (``--n-scipy``), on one core.
+  the headline ``batch_speedup`` is the fastest against SciPy RK45's throughput, that of its loop
+  over a subset (``--n-scipy``), on one core (the faster of two passes).
 
 The single-flight timings alternate jaxflight and SciPy three times and keep the best of each,
 so that both see the same load on a shared machine.
 
-``max_rel_diff`` is the largest ``|x_jaxflight - x_scipy| / max(|x_scipy|, 1)`` over the final
-states of the single flight and of the SciPy subset (headline integrators). Compilation time is
+Accuracy: ``max_rel_diff`` is the largest ``|x_jaxflight - x_scipy| / max(|x_scipy|, 1)`` over
+the final states of the single flight and of the SciPy subset (headline variants against SciPy
+RK45); ``error_vs_reference`` gives each integrator's own error, against SciPy DOP853 at
+rtol = atol = 1e-12 on the single flight and the first lanes of the subset. Compilation time is
 the first call's time minus the best later call's.
 
 Run: ``.venv/bin/python benchmarks/sixdof.py [--json] [--n 1000] [--n-scipy 20]``.
@@ -113,15 +120,14 @@ def diffrax_vmap(aircraft, control, x0s):
     return jax.vmap(lambda x: _diffrax_final(aircraft, control, x))(x0s)
 
 
-def scipy_flight(tx: TxNumpy, u_trim, x0):
-    """Final state after the pulse by solve_ivp RK45 in two pieces (onto the control jump)."""
+def scipy_flight(tx: TxNumpy, u_trim, x0, method="RK45", rtol=RTOL, atol=ATOL):
+    """Final state after the pulse by solve_ivp in two pieces (onto the control jump)."""
     u_on = np.asarray(u_trim).copy()
     u_on[DA] += PULSE_DA
     u_off = np.asarray(u_trim)
-    s1 = solve_ivp(lambda t, x: tx.xdot(x, u_on), (0.0, T_PULSE), x0, rtol=RTOL, atol=ATOL)
-    s2 = solve_ivp(
-        lambda t, x: tx.xdot(x, u_off), (T_PULSE, T_FINAL), s1.y[:, -1], rtol=RTOL, atol=ATOL
-    )
+    kw = dict(method=method, rtol=rtol, atol=atol)
+    s1 = solve_ivp(lambda t, x: tx.xdot(x, u_on), (0.0, T_PULSE), x0, **kw)
+    s2 = solve_ivp(lambda t, x: tx.xdot(x, u_off), (T_PULSE, T_FINAL), s1.y[:, -1], **kw)
     return s2.y[:, -1], s1.nfev + s2.nfev
 
 
@@ -136,6 +142,9 @@ def time_jax(fn, repeats: int):
     return max(first - run, 0.0), run, out["r"]
 
 
+PAIRS = {"dopri5": "RK45", "dop853": "DOP853"}  # jaxflight method -> SciPy's same pair
+
+
 def run(n: int = 1000, n_scipy: int = 20, repeats: int = 5, diffrax_too: bool = True) -> dict:
     aircraft, tr, control, x_trim, x0 = setup(n)
     tx = TxNumpy(aircraft)
@@ -147,40 +156,58 @@ def run(n: int = 1000, n_scipy: int = 20, repeats: int = 5, diffrax_too: bool = 
             MODEL, aircraft, xs, control, T_FINAL, rtol=RTOL, atol=ATOL, jump_ts=[T_PULSE], **kw
         )
 
-    # --- single flight, interleaved with SciPy -----------------------------------------------
+    # --- single flight, each jaxflight pair interleaved with SciPy RK45 -------------------------
     x1 = jnp.asarray(x_trim)[None, :]
-    compile_single = first_call_time(lambda: jax.block_until_ready(batch(x1)))
-    jax_runs, scipy_runs = [], []
-    for _ in range(3):
-        jax_runs.append(best_time(lambda: jax.block_until_ready(batch(x1)), repeats))
-        t = time.perf_counter()
-        x_sp, nfev = scipy_flight(tx, u_trim, x_trim)
-        scipy_runs.append(time.perf_counter() - t)
-    t_single, t_scipy_single = min(jax_runs), min(scipy_runs)
-    sol1 = batch(x1)
-    singles = {
-        "integrate_batch (1 lane)": dict(
-            compile_s=max(compile_single - t_single, 0.0),
-            run_s=t_single,
+    singles, sols1 = {}, {}
+    scipy_runs = []
+    for method in PAIRS:
+        compile_single = first_call_time(
+            lambda m=method: jax.block_until_ready(batch(x1, method=m))
+        )
+        jax_runs = []
+        for _ in range(3):
+            jax_runs.append(
+                best_time(lambda m=method: jax.block_until_ready(batch(x1, method=m)), repeats)
+            )
+            t = time.perf_counter()
+            x_sp, nfev = scipy_flight(tx, u_trim, x_trim)
+            scipy_runs.append(time.perf_counter() - t)
+        sol1 = batch(x1, method=method)
+        name = f"integrate_batch {method} (1 lane)"
+        singles[name] = dict(
+            compile_s=max(compile_single - min(jax_runs), 0.0),
+            run_s=min(jax_runs),
+            runs_s=jax_runs,
             steps=int(sol1.n_accepted[0]),
             rejected=int(sol1.n_rejected[0]),
-            x=np.asarray(sol1.x[0]),
         )
-    }
+        sols1[name] = np.asarray(sol1.x[0])
     if diffrax_too:
         c, t, xd = time_jax(lambda: diffrax_single(aircraft, control, jnp.asarray(x_trim)), repeats)
-        singles["diffrax Dopri5 (solve)"] = dict(compile_s=c, run_s=t, x=np.asarray(xd))
-    for v in singles.values():
+        singles["diffrax Dopri5 (solve)"] = dict(compile_s=c, run_s=t)
+        sols1["diffrax Dopri5 (solve)"] = np.asarray(xd)
+    t_scipy_single = min(scipy_runs)
+    scipy_singles = {"RK45": t_scipy_single}
+    t = time.perf_counter()
+    x_sp853, nfev853 = scipy_flight(tx, u_trim, x_trim, "DOP853")
+    scipy_singles["DOP853"] = time.perf_counter() - t
+    x_ref, _ = scipy_flight(tx, u_trim, x_trim, "DOP853", rtol=1e-12, atol=1e-12)
+    for name, v in singles.items():
         v["speedup"] = t_scipy_single / v["run_s"]
-        v["max_rel_diff_vs_scipy"] = max_rel_diff(v.pop("x"), x_sp)
+        for method, scipy_method in PAIRS.items():
+            if method in name:
+                v[f"speedup_vs_scipy_{scipy_method}"] = scipy_singles[scipy_method] / v["run_s"]
+        v["max_rel_diff_vs_scipy"] = max_rel_diff(sols1[name], x_sp)
+        v["error_vs_reference"] = max_rel_diff(sols1[name], x_ref)
 
     # --- batch --------------------------------------------------------------------------------
     xs = jnp.asarray(x0)
     b_repeats = max(2, repeats // 2)
     configs = {
-        f"integrate_batch per_lane ({n_dev} devices)": dict(),
-        "integrate_batch per_lane (1 device)": dict(devices=None),
-        "integrate_batch shared (1 device)": dict(step_size="shared"),
+        f"integrate_batch dopri5 per_lane ({n_dev} devices)": dict(),
+        f"integrate_batch dop853 per_lane ({n_dev} devices)": dict(method="dop853"),
+        "integrate_batch dopri5 per_lane (1 device)": dict(devices=None),
+        "integrate_batch dopri5 shared (1 device)": dict(step_size="shared"),
     }
     batches, sols = {}, {}
     for name, kw in configs.items():
@@ -191,6 +218,7 @@ def run(n: int = 1000, n_scipy: int = 20, repeats: int = 5, diffrax_too: bool = 
             run_s=t,
             traj_per_s=n / t,
             loop_iterations=int(s.n_iterations),
+            mean_attempted_steps=float(np.mean(np.asarray(s.n_accepted + s.n_rejected))),
             all_ok=bool(np.all(np.asarray(s.status) == SUCCESS)),
         )
     if diffrax_too:
@@ -198,15 +226,39 @@ def run(n: int = 1000, n_scipy: int = 20, repeats: int = 5, diffrax_too: bool = 
         sols["diffrax vmap (1 device)"] = np.asarray(xv)
         batches["diffrax vmap (1 device)"] = dict(compile_s=c, run_s=t, traj_per_s=n / t)
     subset = np.unique(np.linspace(0, n - 1, n_scipy).round().astype(int))
-    t = time.perf_counter()
-    x_sp_sub = np.array([scipy_flight(tx, u_trim, x0[i])[0] for i in subset])
-    scipy_tps = subset.size / (time.perf_counter() - t)
+    # each SciPy loop twice, alternately, keeping the faster pass (the least disturbed by load)
+    scipy_tps, x_sp_sub = {m: 0.0 for m in PAIRS.values()}, {}
+    for _ in range(2):
+        for scipy_method in PAIRS.values():
+            t = time.perf_counter()
+            x_sp_sub[scipy_method] = np.array(
+                [scipy_flight(tx, u_trim, x0[i], scipy_method)[0] for i in subset]
+            )
+            tps = subset.size / (time.perf_counter() - t)
+            scipy_tps[scipy_method] = max(scipy_tps[scipy_method], tps)
+    ref_lanes = subset[: min(5, subset.size)]
+    x_ref_sub = np.array(
+        [scipy_flight(tx, u_trim, x0[i], "DOP853", 1e-12, 1e-12)[0] for i in ref_lanes]
+    )
     for name, v in batches.items():
-        v["speedup"] = v["traj_per_s"] / scipy_tps
-        v["max_rel_diff_vs_scipy"] = max_rel_diff(sols[name][subset], x_sp_sub)
+        v["speedup"] = v["traj_per_s"] / scipy_tps["RK45"]
+        if "dop853" in name:
+            v["speedup_vs_scipy_DOP853"] = v["traj_per_s"] / scipy_tps["DOP853"]
+        elif "integrate_batch" in name:
+            v["speedup_vs_scipy_RK45"] = v["speedup"]
+        v["max_rel_diff_vs_scipy"] = max_rel_diff(sols[name][subset], x_sp_sub["RK45"])
+        v["error_vs_reference"] = max_rel_diff(sols[name][ref_lanes], x_ref_sub)
     best = max(batches, key=lambda k: batches[k]["traj_per_s"])
-
-    head_single = singles["integrate_batch (1 lane)"]
+    best_single = min(
+        (k for k in singles if k.startswith("integrate_batch")), key=lambda k: singles[k]["run_s"]
+    )
+    head_single = singles[best_single]
+    scipy_error = {
+        "single_RK45": max_rel_diff(x_sp, x_ref),
+        "single_DOP853": max_rel_diff(x_sp853, x_ref),
+        "batch_RK45": max_rel_diff(x_sp_sub["RK45"][: ref_lanes.size], x_ref_sub),
+        "batch_DOP853": max_rel_diff(x_sp_sub["DOP853"][: ref_lanes.size], x_ref_sub),
+    }
     return {
         "altitude_m": ALTITUDE,
         "mach": MACH,
@@ -218,19 +270,34 @@ def run(n: int = 1000, n_scipy: int = 20, repeats: int = 5, diffrax_too: bool = 
         "n_scipy": int(subset.size),
         "jax_devices": n_dev,
         "single_speedup": head_single["speedup"],
+        "single_variant": best_single,
+        "single_speedup_same_pair": {
+            m: singles[f"integrate_batch {m} (1 lane)"][f"speedup_vs_scipy_{sm}"]
+            for m, sm in PAIRS.items()
+        },
         "batch_speedup": batches[best]["speedup"],
         "batch_variant": best,
+        "batch_speedup_same_pair": {
+            m: max(
+                v[f"speedup_vs_scipy_{sm}"]
+                for k, v in batches.items()
+                if f"integrate_batch {m}" in k and f"speedup_vs_scipy_{sm}" in v
+            )
+            for m, sm in PAIRS.items()
+        },
         "max_rel_diff": max(
             head_single["max_rel_diff_vs_scipy"], batches[best]["max_rel_diff_vs_scipy"]
         ),
         "compile_s": head_single["compile_s"] + batches[best]["compile_s"],
         "single_jaxflight_s": head_single["run_s"],
         "single_scipy_s": t_scipy_single,
-        "single_jaxflight_runs_s": jax_runs,
+        "single_scipy_s_by_method": scipy_singles,
         "single_scipy_runs_s": scipy_runs,
-        "scipy_nfev_single": int(nfev),
+        "scipy_nfev_single": {"RK45": int(nfev), "DOP853": int(nfev853)},
         "batch_jaxflight_traj_per_s": batches[best]["traj_per_s"],
-        "batch_scipy_traj_per_s": scipy_tps,
+        "batch_scipy_traj_per_s": scipy_tps["RK45"],
+        "batch_scipy_traj_per_s_by_method": scipy_tps,
+        "scipy_error_vs_reference": scipy_error,
         "single": singles,
         "batch": batches,
         "machine": machine_info(),
@@ -244,18 +311,24 @@ def print_report(r: dict) -> None:
         [
             ("single: jaxflight, s", r["single_jaxflight_s"]),
             ("single: SciPy RK45, s", r["single_scipy_s"]),
-            ("single speedup", r["single_speedup"]),
+            ("single speedup (vs SciPy RK45)", r["single_speedup"]),
+            ("single variant", r["single_variant"]),
+            ("single speedup, same pair", r["single_speedup_same_pair"]),
             (f"batch of {r['n_batch']}: jaxflight traj/s", r["batch_jaxflight_traj_per_s"]),
-            (f"SciPy loop ({r['n_scipy']}) traj/s", r["batch_scipy_traj_per_s"]),
-            ("batch speedup", r["batch_speedup"]),
+            (f"SciPy RK45 loop ({r['n_scipy']}) traj/s", r["batch_scipy_traj_per_s"]),
+            ("batch speedup (vs SciPy RK45)", r["batch_speedup"]),
             ("batch variant", r["batch_variant"]),
-            ("max rel diff vs SciPy", r["max_rel_diff"]),
+            ("batch speedup, same pair", r["batch_speedup_same_pair"]),
+            ("max rel diff vs SciPy RK45", r["max_rel_diff"]),
+            ("SciPy error vs reference", r["scipy_error_vs_reference"]),
             ("compile time, s", r["compile_s"]),
             ("machine", r["machine"]),
         ],
     )
     print()
-    header = f"{'variant':<52}{'run s':>9}{'speedup':>9}{'compile s':>10}{'vs SciPy':>10}"
+    header = (
+        f"{'variant':<52}{'run s':>9}{'speedup':>9}{'compile s':>10}{'vs SciPy':>10}{'vs ref':>10}"
+    )
     print(header)
     print("-" * len(header))
     for group in ("single", "batch"):
@@ -263,7 +336,10 @@ def print_report(r: dict) -> None:
             print(
                 f"{group + ': ' + name:<52}{v['run_s']:>9.4f}{v['speedup']:>9.1f}"
                 f"{v['compile_s']:>10.2f}{v['max_rel_diff_vs_scipy']:>10.1e}"
+                f"{v['error_vs_reference']:>10.1e}"
             )
+    print("(speedup: against SciPy RK45; vs SciPy: RK45's final states; vs ref: SciPy DOP853 at")
+    print(" rtol = atol = 1e-12)")
 
 
 def main(argv=None) -> int:

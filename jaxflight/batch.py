@@ -1,22 +1,37 @@
 """Batched integration: many flights of one dynamics model stepped together in one loop.
 
 :func:`integrate_batch` integrates ``B`` initial states of any :mod:`jaxflight.dynamics` model at
-once with the Dormand-Prince 5(4) embedded Runge-Kutta pair (J. R. Dormand and P. J. Prince, "A
-family of embedded Runge-Kutta formulae", J. Comput. Appl. Math. 6(1), 1980; the coefficients
-below are those of that paper, as tabulated in Hairer, Norsett and Wanner, *Solving Ordinary
-Differential Equations I*, 2nd ed., 1993, Table II.5.2). The whole batch is one system of shape
-``(n_states, B)``: each stage evaluates ``model.state_derivative`` vmapped over the lanes, and the
-whole integration is a single ``lax.while_loop`` that keeps only the current state, so the cost
-is six vectorised right-hand-side evaluations per iteration and no per-lane control flow.
+once with an embedded explicit Runge-Kutta pair (``method``):
 
-Step-size control follows the classic scheme of Hairer, Norsett and Wanner (sec. II.4), the one
-SciPy's ``solve_ivp(method="RK45")`` uses, so at equal tolerances the two produce the same step
-sequence for one lane:
+* ``"dopri5"`` (default): Dormand-Prince 5(4) (J. R. Dormand and P. J. Prince, "A family of
+  embedded Runge-Kutta formulae", J. Comput. Appl. Math. 6(1), 1980; the coefficients below are
+  those of that paper, as tabulated in Hairer, Norsett and Wanner, *Solving Ordinary
+  Differential Equations I*, 2nd ed., 1993, Table II.5.2), SciPy's RK45: six evaluations a step;
+* ``"dop853"``: Dormand-Prince 8(5,3) as in Hairer's DOP853 (ibid., sec. II.10), SciPy's
+  DOP853, whose published coefficients it reads from ``scipy.integrate.DOP853``: twelve
+  evaluations a step and far fewer steps (on the 6-DOF benchmark flight at rtol 1e-6, SciPy's
+  DOP853 needs 1,972 evaluations to RK45's 2,662, and ends 75 times closer to a tight
+  reference).
+
+The whole batch is one system of shape ``(n_states, B)``: each stage evaluates the model's
+right-hand side vmapped over the lanes, and the whole integration is a single
+``lax.while_loop`` that keeps only the current state, so the cost is a few vectorised
+right-hand-side evaluations per iteration and no per-lane control flow.
+
+Step-size control follows Hairer, Norsett and Wanner (sec. II.4):
 
 * error norm: root-mean-square over the state components of ``err_i / (atol + rtol max(|y_i|,
-  |y_new_i|))``; a step is accepted when the norm is below 1;
-* new step: ``h * min(10, 0.9 norm^(-1/5))`` after acceptance (at most ``h`` right after a
-  rejection), ``h * max(0.2, 0.9 norm^(-1/5))`` after rejection;
+  |y_new_i|))`` (for DOP853, Hairer's blend of its fifth- and third-order estimates); a step is
+  accepted when the norm is below 1;
+* new step (``step_controller="i"``, SciPy's rule): ``h * min(10, 0.9 norm^(-1/(q+1)))`` after
+  acceptance (at most ``h`` right after a rejection), ``h * max(0.2, 0.9 norm^(-1/(q+1)))`` after
+  rejection, q the order of the error estimator (4 or 7); with it one lane takes exactly
+  SciPy's steps at equal tolerances;
+* ``step_controller="pi"`` (default): proportional-integral control, Hairer's DOPRI5 "Lund
+  stabilisation" (K. Gustafsson, ACM TOMS 17(4), 1991): after acceptance the factor is
+  ``0.9 norm^-(1/5 - 0.75 beta) norm_prev^beta`` with beta = 0.04, which damps the
+  grow-reject cycle of the classic rule (on the 6-DOF benchmark flight 40 rejected steps of 428
+  instead of 71 of 442); DOP853 keeps beta = 0, as Hairer's code does;
 * first step: Hairer's starting-step algorithm (sec. II.4), one extra evaluation.
 
 Two ways to share the work (``step_size``):
@@ -569,7 +584,22 @@ def _integrate(model, aircraft, control, x0, *args, chunk_size, devices, **kw):
     )
 
 
-_integrate_jit = eqx.filter_jit(_integrate)
+# A plain jax.jit (the model static, the aircraft and control pytrees traced): its call overhead
+# is a small fraction of eqx.filter_jit's, which matters for single flights of a few ms.
+_integrate_jit = jax.jit(
+    _integrate,
+    static_argnums=(0,),
+    static_argnames=(
+        "method",
+        "step_size",
+        "controller",
+        "ground_stop",
+        "aircraft_axis",
+        "control_axis",
+        "chunk_size",
+        "devices",
+    ),
+)
 
 
 def _lane_devices(devices, n_lanes: int):
