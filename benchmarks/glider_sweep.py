@@ -15,7 +15,7 @@ A second comparison stops each lane at ground contact (``ground_stop=True`` in
 Measured side by side in one run:
 
 * jaxflight :func:`~jaxflight.batch.integrate_batch` (Dormand-Prince 5(4) with the same error
-  norm and step-size rule as SciPy's RK45), per-lane step sizes, lanes in cache-sized groups and
+  norm and step-size rule as SciPy's RK45, ``step_controller="i"``), per-lane step sizes, lanes in cache-sized groups and
   split over the CPU cores (the headline: JAX shows one CPU device unless told otherwise, so this
   script sets ``XLA_FLAGS=--xla_force_host_platform_device_count=<cores>`` before JAX starts;
   ``--devices 1`` turns that off); the same on one device, in one group of all lanes, and with one
@@ -178,8 +178,9 @@ def run(n: int = 10_000, n_scipy: int = 200, repeats: int = 5, diffrax_too: bool
     }
 
     def batch(**kw):
+        # SciPy's step-size rule, so that each lane takes RK45's steps
         return lambda: integrate_batch(
-            MODEL, aircraft, x0_j, control, T_FINAL, rtol=RTOL, atol=ATOL, **kw
+            MODEL, aircraft, x0_j, control, T_FINAL, rtol=RTOL, atol=ATOL, step_controller="i", **kw
         )
 
     # --- headline: per-lane steps, lanes split over the CPU devices, interleaved with SciPy ---
