@@ -19,7 +19,8 @@ compared like for like.
 * batch: 1,000 starts perturbed from the trim (seeded normal perturbations of every state), by
   ``integrate_batch`` with per-lane step sizes (lanes split over the CPU cores: the script sets
   ``XLA_FLAGS=--xla_force_host_platform_device_count=<cores>`` before JAX starts; ``--devices 1``
-  turns that off), the same on one device, one shared step size, and ``jax.vmap`` over diffrax;
+  turns that off; groups of up to 512 lanes, which measured faster here than the default 256),
+  the same on one device, one shared step size, and ``jax.vmap`` over diffrax;
   the headline ``batch_speedup`` is the fastest against SciPy RK45's throughput, that of its loop
   over a subset (``--n-scipy``), on one core (the faster of two passes).
 
@@ -202,10 +203,10 @@ def run(n: int = 1000, n_scipy: int = 20, repeats: int = 5, diffrax_too: bool = 
 
     # --- batch --------------------------------------------------------------------------------
     xs = jnp.asarray(x0)
-    b_repeats = max(2, repeats // 2)
+    b_repeats = max(3, repeats // 2)
     configs = {
-        f"integrate_batch dopri5 per_lane ({n_dev} devices)": dict(),
-        f"integrate_batch dop853 per_lane ({n_dev} devices)": dict(method="dop853"),
+        f"integrate_batch dopri5 per_lane ({n_dev} devices)": dict(chunk_size=512),
+        f"integrate_batch dop853 per_lane ({n_dev} devices)": dict(method="dop853", chunk_size=512),
         "integrate_batch dopri5 per_lane (1 device)": dict(devices=None),
         "integrate_batch dopri5 shared (1 device)": dict(step_size="shared"),
     }

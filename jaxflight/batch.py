@@ -584,22 +584,41 @@ def _integrate(model, aircraft, control, x0, *args, chunk_size, devices, **kw):
     )
 
 
-# A plain jax.jit (the model static, the aircraft and control pytrees traced): its call overhead
-# is a small fraction of eqx.filter_jit's, which matters for single flights of a few ms.
-_integrate_jit = jax.jit(
-    _integrate,
-    static_argnums=(0,),
-    static_argnames=(
-        "method",
-        "step_size",
-        "controller",
-        "ground_stop",
-        "aircraft_axis",
-        "control_axis",
-        "chunk_size",
-        "devices",
-    ),
+_STATIC_ARGNAMES = (
+    "method",
+    "step_size",
+    "controller",
+    "ground_stop",
+    "aircraft_axis",
+    "control_axis",
+    "chunk_size",
+    "devices",
 )
+# XLA's CPU backend compiles elementwise fusions with one of two code generators; for this loop
+# (many small kernels per step) the older one gave faster code: on a 2-core x86 CPU a single
+# 6-DOF flight took 1.8 ms instead of 2.9 ms, a batch of 1,000 about the same or slightly less.
+_CPU_COMPILER_OPTIONS = {"xla_cpu_use_fusion_emitters": False}
+
+
+@functools.cache
+def _integrate_jit(platform: str):
+    """The compiled integration for a backend: a plain jax.jit (the model static, the aircraft
+    and control pytrees traced), whose call overhead is a small fraction of eqx.filter_jit's,
+    which matters for single flights of a few ms; on a CPU with the options above when this
+    XLA knows them."""
+    options = None
+    if platform == "cpu":
+        try:
+            jax.jit(lambda x: x + 1.0, compiler_options=_CPU_COMPILER_OPTIONS)(0.0)
+            options = _CPU_COMPILER_OPTIONS
+        except jax.errors.JaxRuntimeError:  # an XLA without the option: its default generator
+            options = None
+    return jax.jit(
+        _integrate,
+        static_argnums=(0,),
+        static_argnames=_STATIC_ARGNAMES,
+        compiler_options=options,
+    )
 
 
 def _lane_devices(devices, n_lanes: int):
@@ -735,7 +754,7 @@ def integrate_batch(
     platform = (devs or jax.devices())[0].platform
     chunk = _chunk_lanes(chunk_size, platform) if step_size == "per_lane" else None
     as_f = _as_float
-    return _integrate_jit(
+    return _integrate_jit(platform)(
         model,
         aircraft,
         control,
