@@ -90,6 +90,7 @@ except ImportError:  # pragma: no cover - older JAX
 from jaxflight._types import Array
 from jaxflight.aircraft.model import Aircraft
 from jaxflight.controls import AbstractControl, check_times
+from jaxflight.dynamics.components import stack_components
 from jaxflight.dynamics.models import AbstractDynamics
 
 STEP_SIZE_MODES = ("per_lane", "shared")
@@ -170,8 +171,9 @@ def _make_rhs(model: AbstractDynamics, aircraft, control, aircraft_axis, control
 
     Over many lanes the components are stacked as rows after the vmap, so that XLA computes
     each as one contiguous, vectorised row. Over a few lanes (a single flight) kernel launches
-    dominate instead: the components are stacked inside the vmapped function in groups of at
-    most four, which XLA's CPU backend fuses with the code computing them.
+    dominate instead: the components are stacked inside the vmapped function by
+    :func:`~jaxflight.dynamics.components.stack_components`, which XLA's CPU backend fuses with
+    the code computing them.
     """
     in_axes = (0, 1, aircraft_axis, control_axis)
 
@@ -179,8 +181,7 @@ def _make_rhs(model: AbstractDynamics, aircraft, control, aircraft_axis, control
         return model.state_derivative_components(x, ctl(t, x), ac)
 
     def grouped(t, x, ac, ctl):
-        rows = components(t, x, ac, ctl)
-        return jnp.concatenate([jnp.stack(rows[i : i + 4]) for i in range(0, len(rows), 4)])
+        return stack_components(components(t, x, ac, ctl))
 
     by_rows = jax.vmap(components, in_axes=in_axes, out_axes=0)
     by_groups = jax.vmap(grouped, in_axes=in_axes, out_axes=1)
@@ -195,13 +196,12 @@ def _make_rhs(model: AbstractDynamics, aircraft, control, aircraft_axis, control
 
 class _Tableau(NamedTuple):
     """An embedded explicit Runge-Kutta pair: nodes c, coefficients a (rows of the lower
-    triangle), solution weights b, the order of the solution and of the error estimator, and
-    the error weights (``e`` for one estimate; ``e5`` and ``e3`` for DOP853's two)."""
+    triangle), solution weights b, the order of the error estimator, and the error weights
+    (``e`` for one estimate; ``e5`` and ``e3`` for DOP853's two)."""
 
     c: tuple[float, ...]
     a: tuple[tuple[float, ...], ...]
     b: tuple[float, ...]
-    order: int
     error_order: int
     e: tuple[float, ...] = ()
     e5: tuple[float, ...] = ()
@@ -209,7 +209,7 @@ class _Tableau(NamedTuple):
     pi_beta: float = 0.0
 
 
-_DOPRI5 = _Tableau(c=_C[:6], a=_A, b=_B[:6], order=5, error_order=4, e=_E, pi_beta=_PI_BETA_DOPRI5)
+_DOPRI5 = _Tableau(c=_C[:6], a=_A, b=_B[:6], error_order=4, e=_E, pi_beta=_PI_BETA_DOPRI5)
 
 
 @functools.cache
@@ -225,7 +225,6 @@ def _dop853() -> _Tableau:
         c=tuple(float(v) for v in DOP853.C[:n]),
         a=a,
         b=tuple(float(v) for v in DOP853.B),
-        order=8,
         error_order=7,
         e5=tuple(float(v) for v in DOP853.E5[:n]),
         e3=tuple(float(v) for v in DOP853.E3[:n]),
@@ -612,7 +611,7 @@ def _integrate_jit(platform: str):
             jax.jit(lambda x: x + 1.0, compiler_options=_CPU_COMPILER_OPTIONS)(0.0)
             options = _CPU_COMPILER_OPTIONS
         except jax.errors.JaxRuntimeError:  # an XLA without the option: its default generator
-            options = None
+            pass
     return jax.jit(
         _integrate,
         static_argnums=(0,),

@@ -18,10 +18,17 @@ import jax.numpy as jnp
 from jaxflight._types import Array, Matrix3, Quaternion, Vector3
 from jaxflight.trig import sin_cos
 
+_NORM_EPS = 1e-30  # added under the square root: a finite gradient at zero
 
-def safe_norm(v: Array, axis: int = -1, eps: float = 1e-30) -> Array:
+
+def safe_norm(v: Array, axis: int = -1, eps: float = _NORM_EPS) -> Array:
     """Euclidean norm with a finite gradient at zero (any unit)."""
     return jnp.sqrt(jnp.sum(v * v, axis=axis) + eps)
+
+
+def component_norm(*components) -> Array:
+    """:func:`safe_norm` of a vector given as separate component arrays (any unit)."""
+    return jnp.sqrt(sum(c * c for c in components) + _NORM_EPS)
 
 
 def dcm_entries_from_euler(phi, theta, psi) -> tuple[tuple[Array, Array, Array], ...]:
@@ -72,7 +79,7 @@ def quaternion_from_euler(phi, theta, psi) -> Quaternion:
 def dcm_entries_from_quaternion(q0, q1, q2, q3) -> tuple[tuple[Array, Array, Array], ...]:
     """Entries of the earth-to-body DCM from quaternion components (scalar first), normalized
     first; three rows of three arrays, as :func:`dcm_entries_from_euler`."""
-    inv_norm = 1.0 / jnp.sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3 + 1e-30)
+    inv_norm = 1.0 / component_norm(q0, q1, q2, q3)
     q0, q1, q2, q3 = q0 * inv_norm, q1 * inv_norm, q2 * inv_norm, q3 * inv_norm
     return (
         (q0**2 + q1**2 - q2**2 - q3**2, 2 * (q1 * q2 + q0 * q3), 2 * (q1 * q3 - q0 * q2)),

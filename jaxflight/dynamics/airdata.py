@@ -10,6 +10,7 @@ import equinox as eqx
 import jax.numpy as jnp
 
 from jaxflight._types import Array, Vector3
+from jaxflight.rotations import component_norm
 
 
 class AirData(eqx.Module):
@@ -38,7 +39,7 @@ def air_data(v_b: Vector3, rho, a) -> AirData:
     """Air data from body-axis velocity ``v_b`` (m/s; an array or a tuple of the components),
     density (kg/m^3), sound speed (m/s)."""
     u, v, w = v_b[0], v_b[1], v_b[2]
-    V = jnp.sqrt(u * u + v * v + w * w + 1e-30)  # as rotations.safe_norm, from the components
+    V = component_norm(u, v, w)
     alpha = jnp.arctan2(w, u)
     beta = jnp.arcsin(jnp.clip(v / V, -1.0, 1.0))
     return AirData(V=V, alpha=alpha, beta=beta, qbar=0.5 * rho * V**2, mach=V / a, rho=rho, a=a)

@@ -24,6 +24,7 @@ from jaxflight.aero.base import AeroInputs
 from jaxflight.aircraft.model import Aircraft
 from jaxflight.controls import DT, AbstractControl
 from jaxflight.dynamics.airdata import AirData, air_data
+from jaxflight.dynamics.components import stack_components
 from jaxflight.rotations import (
     dcm_entries_from_euler,
     dcm_entries_from_quaternion,
@@ -174,18 +175,6 @@ def _rigid_body(x: Array, C_bn, u: Array, aircraft: Aircraft) -> list[Array]:
     return [u_dot, v_dot, w_dot, x_dot, y_dot, z_dot, p_dot, q_dot, r_dot]
 
 
-def stack_state_derivative(components: list[Array]) -> Array:
-    """The state derivative from its components (one array each), stacked as the velocity,
-    position, rate and attitude groups and then concatenated.
-
-    Equal to ``jnp.stack(components)``; grouped because XLA's CPU backend fuses a concatenation
-    of a few operands with the code computing them, but not one of a dozen, which for a single
-    flight would cost a separate kernel per component at every evaluation.
-    """
-    groups = [components[0:3], components[3:6], components[6:9], components[9:]]
-    return jnp.concatenate([jnp.stack(g) for g in groups])
-
-
 def euler_state_derivative_components(x: Array, u: Array, aircraft: Aircraft) -> list[Array]:
     """The 12 components of x_dot of the Euler-angle 6-DOF model, one array each."""
     phi, theta, psi = x[PHI], x[THETA], x[PSI]
@@ -195,7 +184,7 @@ def euler_state_derivative_components(x: Array, u: Array, aircraft: Aircraft) ->
 
 def euler_state_derivative(x: Array, u: Array, aircraft: Aircraft) -> Array:
     """x_dot (12,) of the Euler-angle 6-DOF model at state x (12,) and controls u (7,)."""
-    return stack_state_derivative(euler_state_derivative_components(x, u, aircraft))
+    return stack_components(euler_state_derivative_components(x, u, aircraft))
 
 
 def quaternion_state_derivative_components(x: Array, u: Array, aircraft: Aircraft) -> list[Array]:
@@ -212,7 +201,7 @@ def quaternion_state_derivative_components(x: Array, u: Array, aircraft: Aircraf
 def quaternion_state_derivative(x: Array, u: Array, aircraft: Aircraft) -> Array:
     """x_dot (13,) of the quaternion 6-DOF model (see
     :func:`quaternion_state_derivative_components`)."""
-    return stack_state_derivative(quaternion_state_derivative_components(x, u, aircraft))
+    return stack_components(quaternion_state_derivative_components(x, u, aircraft))
 
 
 def six_dof_euler(t, x: Array, args: SixDofArgs) -> Array:
